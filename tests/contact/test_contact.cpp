@@ -252,12 +252,27 @@ TEST_CASE("warm and cold starts agree, and a warm start from the previous step c
       CAPTURE(n);
       CAPTURE(k);
       REQUIRE(c[k].status == w[k].status);
-      if (c[k].status == ContactStatus::in_contact || c[k].status == ContactStatus::separated) {
+      if (c[k].status == ContactStatus::in_contact) {
+        // Each reported point lies within the tolerance (1e-9 m, s_w scaled by the radius) of
+        // the solution; the penetration, stationary there, agrees far closer.
+        const double position = 2.0 * detector.settings().tolerance;
         CHECK(w[k].penetration == doctest::Approx(c[k].penetration).epsilon(1e-9));
-        CHECK(w[k].u_r == doctest::Approx(c[k].u_r).epsilon(1e-9));
-        CHECK(w[k].u_w == doctest::Approx(c[k].u_w).epsilon(1e-9));
-        CHECK(w[k].s_r == doctest::Approx(c[k].s_r).epsilon(1e-9));
-        CHECK(w[k].s_w == doctest::Approx(c[k].s_w).epsilon(1e-9));
+        CHECK(std::abs(w[k].u_r - c[k].u_r) < position);
+        CHECK(std::abs(w[k].u_w - c[k].u_w) < position);
+        CHECK(std::abs(w[k].s_r - c[k].s_r) < position);
+        CHECK(std::abs(w[k].s_w - c[k].s_w) * d.wheel.nominal_radius() < position);
+      } else if (c[k].status == ContactStatus::separated) {
+        // Separated, a warm start converges to separated_tolerance of the gap; the gap itself,
+        // stationary at the solution, agrees to second order.
+        const double gap = -c[k].penetration;
+        const double position = 2.0 * detector.settings().separated_tolerance * gap + 1e-9;
+        CHECK(std::abs(w[k].penetration - c[k].penetration) < 1e-9);
+        CHECK(std::abs(w[k].u_r - c[k].u_r) < position);
+        CHECK(std::abs(w[k].u_w - c[k].u_w) < position);
+        CHECK(std::abs(w[k].s_r - c[k].s_r) < position);
+        CHECK(std::abs(w[k].s_w - c[k].s_w) * d.wheel.nominal_radius() < position);
+      }
+      if (c[k].status == ContactStatus::in_contact || c[k].status == ContactStatus::separated) {
         warm_iterations += w[k].iterations;
         ++warm_calls;
       }

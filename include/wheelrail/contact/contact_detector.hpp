@@ -22,8 +22,13 @@
 // the line contact of a cylinder on a flat rail (a singular J) keeps its lateral position; step
 // limits, clamping to the profiles' domains, a backtracking line search on a weighted |F|^2,
 // Levenberg-Marquardt where it fails, and a 1D bracketing fallback for near-conformal contact.
-// Warm start: the caller's CandidateState. Cold start: a scan over the piece's active range for
-// the wheel circle closest to the rail head, then Newton (and two further starts if needed).
+// Warm start: the caller's CandidateState. Its s_r first follows the wheelset centre's travel
+// along the heading since that solution; then a simplified Newton iteration reuses the inverse
+// Jacobian stored there (residuals in double only, Broyden's rank-one update where it would
+// otherwise go on), accepted while every step lowers the merit and halves; where it does not,
+// Newton with a fresh Jet Jacobian takes over. A separated candidate converges at a fraction of
+// its gap (its gap error is of second order). Cold start: a scan over the piece's active range
+// for the wheel circle closest to the rail head, then Newton (and two further starts if needed).
 //
 // Pose Jacobian: detect() with a Jet-valued pose solves in double, then takes one Newton step in
 // the pose's scalar type, q = q* - J^-1 F(q*, pose) (implicit-function theorem), so every output
@@ -41,6 +46,7 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include "wheelrail/common/error.hpp"
 #include "wheelrail/common/scalar.hpp"
@@ -61,6 +67,11 @@ struct ContactSettings {
   double max_wheel_angle = 1.2;         ///< rad: |s_w| bound (the contact is on the lower half)
   double domain_margin = 0.002;         ///< m: how far iterates may leave a profile's domain
   int cold_start_samples = 24;          ///< wheel-circle samples over a piece in the cold start
+  /// A warm-started candidate that is separated converges when its step is below this fraction
+  /// of its gap (0: the tolerance alone). The gap is stationary at the solution, so its error is
+  /// of second order in the step (below 1e-9 m for ML95 flange gaps up to 20 mm at the default);
+  /// as the gap closes the criterion becomes the tolerance's.
+  double separated_tolerance = 1e-4;
 };
 
 /// Derivatives of one candidate's result with respect to the six wheelset coordinates
@@ -97,7 +108,26 @@ struct CandidateSurfaces {
   Vector3<T> t_u;  ///< dp_r / du_r
   Vector3<T> wheel_point;
   Vector3<T> wheel_normal;  ///< outward, unnormalised
+  double angle = 0.0;       ///< s_w of the evaluation (double evaluations) and its sine and cosine
+  double angle_sin = 0.0;
+  double angle_cos = 1.0;
 };
+
+/// sin and cos of `angle` from those of a nearby `base` by the addition theorem, the increment's
+/// by its series (exact to rounding for |angle - base| <= 1e-3); libm's sincos farther away.
+inline void sin_cos_near(double angle, double base, double base_sin, double base_cos, double& sn, double& cs) noexcept {
+  const double delta = angle - base;
+  if (std::abs(delta) <= 1e-3) {
+    const double d2 = delta * delta;
+    const double sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+    const double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    sn = base_sin * cd + base_cos * sd;
+    cs = base_cos * cd - base_sin * sd;
+  } else {
+    sn = std::sin(angle);
+    cs = std::cos(angle);
+  }
+}
 
 /// Frame from a pose; false (and a default frame) if the pose is not finite or the axle is
 /// vertical or degenerate.
@@ -158,12 +188,13 @@ class ContactDetector {
     }
     if (settings.max_iterations < 1 || settings.cold_start_samples < 2 || !(settings.tolerance > 0.0) ||
         !(settings.max_lateral_step > 0.0) || !(settings.max_longitudinal_step > 0.0) ||
-        !(settings.max_wheel_angle > 0.0) || !(settings.domain_margin >= 0.0)) {
-      throw detail::input_error("ContactDetector: invalid settings (max_iterations ", settings.max_iterations,
-                                ", cold_start_samples ", settings.cold_start_samples, ", tolerance ",
-                                settings.tolerance, ", steps ", settings.max_lateral_step, " / ",
-                                settings.max_longitudinal_step, ", max_wheel_angle ", settings.max_wheel_angle,
-                                ", domain_margin ", settings.domain_margin, ")");
+        !(settings.max_wheel_angle > 0.0) || !(settings.domain_margin >= 0.0) ||
+        !(settings.separated_tolerance >= 0.0 && settings.separated_tolerance <= 0.1)) {
+      throw detail::input_error(
+          "ContactDetector: invalid settings (max_iterations ", settings.max_iterations, ", cold_start_samples ",
+          settings.cold_start_samples, ", tolerance ", settings.tolerance, ", steps ", settings.max_lateral_step, " / ",
+          settings.max_longitudinal_step, ", max_wheel_angle ", settings.max_wheel_angle, ", domain_margin ",
+          settings.domain_margin, ", separated_tolerance ", settings.separated_tolerance, ")");
     }
     const double r0 = wheel_profile.nominal_radius();
     if (!(r0 > 0.0) || !std::isfinite(r0)) {
@@ -255,8 +286,24 @@ class ContactDetector {
   [[nodiscard]] std::array<ContactPoint<Scalar>, 4> detect_wheelset(const WheelsetPose<Scalar>& pose,
                                                                     WheelsetContactState& state) const noexcept {
     std::array<ContactPoint<Scalar>, 4> out;
-    for (std::size_t k = 0; k < 4; ++k) {
-      out[k] = detect(candidate_side(k), candidate_piece(k), pose, state.candidates[k]);
+    if constexpr (std::is_same_v<Scalar, double>) {
+      detail::WheelsetFrame<double> frame;
+      const bool valid = detail::wheelset_frame(pose, frame);
+      for (std::size_t k = 0; k < 4; ++k) {
+        out[k].side = candidate_side(k);
+        out[k].piece = candidate_piece(k);
+        if (!valid) {
+          out[k].status = ContactStatus::invalid_input;
+          continue;
+        }
+        Vector4d q;
+        Matrix4d jacobian;
+        solve(out[k].side, out[k].piece, frame, state.candidates[k], q, jacobian, out[k]);
+      }
+    } else {
+      for (std::size_t k = 0; k < 4; ++k) {
+        out[k] = detect(candidate_side(k), candidate_piece(k), pose, state.candidates[k]);
+      }
     }
     return out;
   }
@@ -496,13 +543,56 @@ class ContactDetector {
   /// J^-1 f by Eigen's closed-form 4x4 inverse where J is well conditioned (|det J| above
   /// 1e-12 of Hadamard's bound, the product of its row norms), else regularised_solve.
   [[nodiscard]] static Vector4d newton_solve(const Matrix4d& jacobian, const Vector4d& f) noexcept {
-    const double bound2 = jacobian.rowwise().squaredNorm().prod();
     Matrix4d inverse;
+    if (regular_inverse(jacobian, inverse)) return inverse * f;
+    return regularised_solve(jacobian, f);
+  }
+
+  /// J^-1 into `inverse` and true where J is well conditioned in newton_solve's sense.
+  [[nodiscard]] static bool regular_inverse(const Matrix4d& jacobian, Matrix4d& inverse) noexcept {
+    const double bound2 = jacobian.rowwise().squaredNorm().prod();
     double det = 0.0;
     bool invertible = false;
     jacobian.computeInverseAndDetWithCheck(inverse, det, invertible, 0.0);
-    if (invertible && det * det > 1e-24 * bound2) return inverse * f;
-    return regularised_solve(jacobian, f);
+    return invertible && det * det > 1e-24 * bound2 && inverse.allFinite();
+  }
+
+  /// Eq. 6 at q in double, without derivatives: the residual of the simplified Newton iteration
+  /// (positions relative to the wheelset centre, as in split_surfaces). Fills `values` as
+  /// evaluate_jet does; false if a value is not finite.
+  /// near_previous: `v` holds an evaluation at a nearby s_w, whose sine and cosine seed this one's.
+  bool evaluate_values(Side side, WheelPiece piece, const detail::WheelsetFrame<double>& w, const Vector4d& q,
+                       Vector4d& f, detail::CandidateSurfaces<double>& v, bool near_previous = false) const noexcept {
+    const double sg = side_sign(side);
+    double sn = 0.0, cs = 1.0;
+    if (near_previous) {
+      detail::sin_cos_near(q[2], v.angle, v.angle_sin, v.angle_cos, sn, cs);
+    } else {
+      sn = std::sin(q[2]);
+      cs = std::cos(q[2]);
+    }
+    const RailSample<double>& r = v.rail;
+    v.lookup = rail(side).lookup(q[0], v.rail);
+    v.height = rail_profile_->evaluate(q[1]);
+    v.radius = wheel_profile_->evaluate(piece, q[3]);
+    const double lateral = sg * q[1];
+    const Vector3<double> p_r = (r.position - w.centre) + lateral * r.frame.col(1) + v.height.value * r.frame.col(2);
+    v.t_s = r.d_position + lateral * r.d_frame.col(1) + v.height.value * r.d_frame.col(2);
+    v.t_u = sg * r.frame.col(1) + v.height.first * r.frame.col(2);
+    v.angle = q[2];
+    v.angle_sin = sn;
+    v.angle_cos = cs;
+    const Vector3<double> rho = sn * w.forward - cs * w.up;
+    const Vector3<double> p_w = (sg * (half_spacing_ + q[3])) * w.axle + v.radius.value * rho;
+    v.wheel_normal = rho - (sg * v.radius.first) * w.axle;
+    const Vector3<double> d = p_w - p_r;
+    f[0] = v.wheel_normal.dot(v.t_s);
+    f[1] = v.wheel_normal.dot(v.t_u);
+    f[2] = d.dot(v.t_s);
+    f[3] = d.dot(v.t_u);
+    v.rail_point = p_r + w.centre;
+    v.wheel_point = p_w + w.centre;
+    return f.allFinite();
   }
 
   /// The two surfaces at q, each side differentiated by Jet<double, 2> in its own parameters
@@ -627,6 +717,91 @@ class ContactDetector {
     Matrix4d damped = a;
     for (int i = 0; i < 4; ++i) damped(i, i) += mu * a(i, i) + 1e-300;
     return -cholesky_solve(damped, jacobian.transpose() * w.asDiagonal() * f);
+  }
+
+  /// Largest lateral step (m, on u_r and u_w) that the simplified Newton iteration takes with the
+  /// previous solution's Jacobian (longitudinal steps, which a rolling wheelset makes every call,
+  /// up to max_longitudinal_step); a larger correction goes to newton() with a fresh Jacobian.
+  static constexpr double chord_step_limit = 1e-3;
+
+  /// Simplified Newton from the warm start q with the stored inverse Jacobian of the previous
+  /// solution: q <- q - J0^-1 F(q), F in double (no derivatives). Accepted while every step
+  /// lowers merit() and is at most half the one before (linear convergence at a rate that makes
+  /// the last step bound the error); true when a step falls below the tolerance, as in newton().
+  /// False hands over to newton() from the last accepted iterate (q, with `values` there).
+  bool chord(Side side, WheelPiece piece, const detail::WheelsetFrame<double>& frame, CandidateState& state,
+             Vector4d& q, Vector4d& q_eval, detail::CandidateSurfaces<double>& values, int& iterations) const noexcept {
+    const auto [lo, hi] = active_range(piece);
+    const RailDb& db = rail(side);
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> inverse(state.inverse_jacobian.data());
+    constexpr double negligible = 1e-24;
+    const auto step_size = [&](const Vector4d& step) {
+      return std::max({std::abs(step[0]), std::abs(step[1]), radius_scale_ * std::abs(step[2]), std::abs(step[3])});
+    };
+    // Converged: the step below the tolerance, or, for a separated candidate, below
+    // separated_tolerance times its gap (the gap is stationary at the solution: its error is of
+    // second order in the step). `values` are those at the iterate the step starts from.
+    const auto converged = [&](double size) {
+      if (size < settings_.tolerance) return true;
+      if (!(settings_.separated_tolerance > 0.0)) return false;
+      const Vector3<double> n = values.t_s.cross(values.t_u);
+      const double gap = side_sign(side) * (values.wheel_point - values.rail_point).dot(n);
+      return gap > 0.0 && size * n.norm() < settings_.separated_tolerance * gap;
+    };
+    Vector4d f, f_trial;
+    ++iterations;
+    q_eval = q;
+    if (state.has_angle) {
+      values.angle = state.s_w;
+      values.angle_sin = state.sin_s_w;
+      values.angle_cos = state.cos_s_w;
+    }
+    if (!evaluate_values(side, piece, frame, q, f, values, state.has_angle)) return false;
+    double phi = merit(f);
+    double previous = HUGE_VAL;
+    Vector4d step = -(inverse * f);
+    for (int k = 0; k < 4; ++k) {
+      if (phi < negligible) return true;
+      const double size = step_size(step);
+      const bool small =
+          std::max(std::abs(step[1]), std::abs(step[3])) < chord_step_limit &&
+          std::max(std::abs(step[0]), radius_scale_ * std::abs(step[2])) < settings_.max_longitudinal_step;
+      if (!small || !(size <= 0.5 * previous)) return false;
+      if (converged(size)) {
+        q += step;
+        clamp_iterate(db, lo, hi, q);
+        return true;
+      }
+      Vector4d trial = q + step;
+      clamp_iterate(db, lo, hi, trial);
+      ++iterations;
+      // On failure `values` need not survive: newton() evaluates afresh.
+      if (!evaluate_values(side, piece, frame, trial, f_trial, values, true)) return false;
+      const double phi_trial = merit(f_trial);
+      if (!(phi_trial < phi || phi_trial < negligible)) return false;
+      Vector4d next = -(inverse * f_trial);
+      // Where the iteration would go on, Broyden's update of the inverse (Sherman-Morrison): the
+      // secant condition H y = dq along this step keeps H close to the moving J^-1 (for steps
+      // well above rounding, 10 nm).
+      if (size > 1e-8 && !converged(step_size(next))) {
+        const Vector4d dq = trial - q;
+        const Vector4d y = f_trial - f;
+        const Vector4d hy = inverse * y;
+        const Eigen::Matrix<double, 1, 4> dqh = dq.transpose() * inverse;
+        const double denominator = dq.dot(hy);
+        if (std::abs(denominator) > 1e-3 * dq.squaredNorm()) {
+          inverse += ((dq - hy) / denominator) * dqh;
+          next = -(inverse * f_trial);
+        }
+      }
+      q = trial;
+      q_eval = trial;
+      f = f_trial;
+      step = next;
+      phi = phi_trial;
+      previous = size;
+    }
+    return false;
   }
 
   /// Newton from q with a backtracking line search on merit(), falling back to
@@ -902,10 +1077,20 @@ class ContactDetector {
     Vector4d q_eval = Vector4d::Zero();
     detail::CandidateSurfaces<double> values;
     bool have_values = false;
+    bool fresh_jacobian = true;  // `jacobian` is J at q_eval (not so after the simplified iteration)
     if (state.valid && std::isfinite(state.s_r) && std::isfinite(state.u_r) && std::isfinite(state.s_w) &&
         std::isfinite(state.u_w)) {
       q = Vector4d(state.s_r, state.u_r, state.s_w, state.u_w);
-      converged = newton(side, piece, frame, q, q_eval, values, jacobian, iterations);
+      if (state.has_centre) {
+        const Vector3<double> travel = frame.centre - Eigen::Map<const Vector3<double>>(state.centre.data());
+        const double ds = travel.dot(frame.forward);
+        if (std::isfinite(ds)) q[0] = std::clamp(q[0] + ds, rail(side).s_min(), rail(side).s_max());
+      }
+      if (state.has_inverse) {
+        converged = chord(side, piece, frame, state, q, q_eval, values, iterations);
+        fresh_jacobian = !converged;
+      }
+      if (!converged) converged = newton(side, piece, frame, q, q_eval, values, jacobian, iterations);
       have_values = true;
     }
     if (!converged) {
@@ -938,9 +1123,27 @@ class ContactDetector {
     out.iterations = iterations;
     out.status = classify(side, piece, q_eval, values.lookup, converged, out.penetration);
     if (converged) {
-      state = CandidateState{q[0], q[1], q[2], q[3], true};
+      state.s_r = q[0];
+      state.u_r = q[1];
+      state.s_w = q[2];
+      state.u_w = q[3];
+      state.valid = true;
+      Eigen::Map<Vector3<double>>(state.centre.data()) = frame.centre;
+      state.has_centre = true;
+      // (angle, angle_sin, angle_cos) is always a consistent triple (evaluate_values writes it);
+      // it seeds the state's where it belongs to q_eval (not after the Jet or generic paths).
+      state.has_angle = values.angle == q_eval[2];
+      if (state.has_angle)
+        detail::sin_cos_near(q[2], values.angle, values.angle_sin, values.angle_cos, state.sin_s_w, state.cos_s_w);
+      if (fresh_jacobian) {
+        Matrix4d inverse;
+        state.has_inverse = regular_inverse(jacobian, inverse);
+        if (state.has_inverse)
+          Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(state.inverse_jacobian.data()) = inverse;
+      }
     } else {
       state.valid = false;
+      state.has_inverse = false;
     }
   }
 
@@ -979,35 +1182,44 @@ class ContactDetector {
     out.rail_point = s.rail_point;
     out.wheel_point = s.wheel_point;
     // Outward rail normal: sigma (t_s x t_u) points up for both rails (u runs to the field side).
-    Vector3<T> normal = sg * s.t_s.cross(s.t_u);
-    const T normal_norm = safe_sqrt(T(normal.squaredNorm()));
-    if (value_of(normal_norm) > 0.0) {
-      normal /= normal_norm;
-    } else {
-      normal = s.rail.frame.col(2);
+    // The rolling direction t_s - (t_s . n) n is formed from the unnormalised normal N as
+    // |N|^2 t_s - (N . t_s) N, so that the two normalisations are independent of each other.
+    const Vector3<T> big_normal = sg * s.t_s.cross(s.t_u);
+    const T normal_norm2 = big_normal.squaredNorm();
+    const Vector3<T> big_longitudinal = normal_norm2 * s.t_s - big_normal.dot(s.t_s) * big_normal;
+    const T longitudinal_norm2 = big_longitudinal.squaredNorm();
+    Vector3<T> normal = s.rail.frame.col(2);
+    Vector3<T> longitudinal = s.rail.frame.col(0);
+    if (value_of(normal_norm2) > 0.0 && value_of(longitudinal_norm2) > 0.0) {
+      // one division for both: 1 / (|N| |L|)
+      const T normal_norm = sqrt(normal_norm2), longitudinal_norm = sqrt(longitudinal_norm2);
+      const T inverse = T(1.0) / (normal_norm * longitudinal_norm);
+      normal = big_normal * T(longitudinal_norm * inverse);
+      longitudinal = big_longitudinal * T(normal_norm * inverse);
+    } else if (value_of(normal_norm2) > 0.0) {
+      normal = big_normal / sqrt(normal_norm2);
     }
     out.normal = normal;
-    Vector3<T> longitudinal = s.t_s - s.t_s.dot(normal) * normal;
-    const T longitudinal_norm = safe_sqrt(T(longitudinal.squaredNorm()));
-    if (value_of(longitudinal_norm) > 0.0) {
-      longitudinal /= longitudinal_norm;
-    } else {
-      longitudinal = s.rail.frame.col(0);
-    }
     out.longitudinal = longitudinal;
     out.lateral = normal.cross(longitudinal);
     out.penetration = -(s.wheel_point - s.rail_point).dot(normal);
     // Curvatures, > 0 where convex: a profile curve y(u) has -y'' / (1 + y'^2)^(3/2); the rail
     // along s has the space curve's normal curvature -kappa N . n; the wheel's circumferential
     // curvature is cos(angle of the normal to the radius) / r = 1 / (r sqrt(1 + r'^2)).
+    // One division per body: rail 1 / (h1^(3/2) |t_s|^2), wheel 1 / (r r1^(3/2)).
     const T h1 = T(1.0) + s.height.first * s.height.first;
-    out.rail_curvature_lateral = -s.height.second / (h1 * sqrt(h1));
-    const T ts2 = s.t_s.squaredNorm();
-    out.rail_curvature_rolling = -s.rail.d_frame.col(0).dot(normal) / (value_of(ts2) > 0.0 ? ts2 : T(1.0));
+    const T h1_32 = h1 * sqrt(h1);
+    const T ts2_raw = s.t_s.squaredNorm();
+    const T ts2 = value_of(ts2_raw) > 0.0 ? ts2_raw : T(1.0);
+    const T rail_inverse = T(1.0) / (h1_32 * ts2);
+    out.rail_curvature_lateral = -s.height.second * ts2 * rail_inverse;
+    out.rail_curvature_rolling = -s.rail.d_frame.col(0).dot(normal) * h1_32 * rail_inverse;
     const T r1 = T(1.0) + s.radius.first * s.radius.first;
-    out.wheel_curvature_lateral = -s.radius.second / (r1 * sqrt(r1));
+    const T r1_12 = sqrt(r1);
     const T r_abs = value_of(s.radius.value) > 1e-9 ? s.radius.value : T(1e-9);
-    out.wheel_curvature_rolling = T(1.0) / (r_abs * sqrt(r1));
+    const T wheel_inverse = T(1.0) / (r_abs * r1 * r1_12);
+    out.wheel_curvature_lateral = -s.radius.second * r_abs * wheel_inverse;
+    out.wheel_curvature_rolling = r1 * wheel_inverse;
   }
 
   template <class Scalar>

@@ -88,6 +88,19 @@ struct CandidateState {
   double s_w = 0.0;
   double u_w = 0.0;
   bool valid = false;
+  /// The inverse of eq. 6's Jacobian at that solution (row-major), which the next warm start
+  /// reuses as the iteration matrix of a simplified Newton iteration while it contracts; the
+  /// detector fills it (has_inverse) when the Jacobian there is well conditioned.
+  std::array<double, 16> inverse_jacobian{};
+  bool has_inverse = false;
+  /// The wheelset centre of that solution (global, m): the next warm start moves s_r by the
+  /// centre's travel along the wheelset's heading, which a rolling wheelset makes every call.
+  std::array<double, 3> centre{};
+  bool has_centre = false;
+  /// sin and cos of s_w (has_angle): they seed the next evaluation's.
+  double sin_s_w = 0.0;
+  double cos_s_w = 1.0;
+  bool has_angle = false;
 };
 
 /// Index of a candidate in a wheelset's four: left tread, left flange, right tread, right flange.

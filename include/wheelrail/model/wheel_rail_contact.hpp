@@ -152,9 +152,10 @@ class WheelRailContact {
                                                        const WheelsetVelocity<Scalar>& velocity,
                                                        State& state) const noexcept {
     WheelsetContactResult<Scalar> out;
+    const std::array<ContactPoint<Scalar>, 4> points = detector_.detect_wheelset(pose, state.contact);
     for (std::size_t k = 0; k < 4; ++k) {
       CandidateContact<Scalar>& c = out.candidates[k];
-      c.point = detector_.detect(candidate_side(k), candidate_piece(k), pose, state.contact.candidates[k]);
+      c.point = points[k];
       evaluate_forces(pose, velocity, state.normal[k], c);
       out.force += c.force;
       out.moment += c.moment;

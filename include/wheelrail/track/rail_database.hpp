@@ -89,17 +89,15 @@ class RailDatabase {
     // compiler vectorises for double.
     const double* a = values(nodes_[k]);
     const double* b = values(nodes_[k + 1]);
-    if constexpr (std::is_arithmetic_v<Scalar>) {
-      Scalar v[24];  // one loop over the 24 values: vectorised
-      for (int i = 0; i < 24; ++i) v[i] = Scalar(w * (b[i] - a[i]) + a[i]);
-      for (int i = 0; i < 3; ++i) {
-        out.position[i] = v[i];
-        out.d_position[i] = v[12 + i];
-      }
-      for (int i = 0; i < 9; ++i) {
-        out.frame.data()[i] = v[3 + i];
-        out.d_frame.data()[i] = v[15 + i];
-      }
+    if constexpr (std::is_arithmetic_v<Scalar>) {  // straight into the output: four vectorised loops
+      Scalar* position = out.position.data();
+      Scalar* frame = out.frame.data();
+      Scalar* d_position = out.d_position.data();
+      Scalar* d_frame = out.d_frame.data();
+      for (int i = 0; i < 3; ++i) position[i] = w * (b[i] - a[i]) + a[i];
+      for (int i = 0; i < 9; ++i) frame[i] = w * (b[3 + i] - a[3 + i]) + a[3 + i];
+      for (int i = 0; i < 3; ++i) d_position[i] = w * (b[12 + i] - a[12 + i]) + a[12 + i];
+      for (int i = 0; i < 9; ++i) d_frame[i] = w * (b[15 + i] - a[15 + i]) + a[15 + i];
     } else {  // Jets: straight into the output, no temporaries
       const auto lerp = [&](int i) { return Scalar(w * (b[i] - a[i]) + a[i]); };
       for (int i = 0; i < 3; ++i) {
