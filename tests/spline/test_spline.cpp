@@ -2,6 +2,7 @@
 #include <ceres/jet.h>
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "wheelrail/spline/akima.hpp"
 #include "wheelrail/spline/cubic_spline.hpp"
 #include "wheelrail/spline/interpolator.hpp"
+#include "wheelrail/spline/piecewise_cubic.hpp"
 #include "wheelrail/spline/shape_preserving.hpp"
 
 using namespace wheelrail;
@@ -61,6 +63,40 @@ TEST_CASE("not-a-knot cubic spline reproduces a cubic exactly") {
     CHECK(c.value == doctest::Approx(cubic(u)).epsilon(1e-12));
     CHECK(c.first == doctest::Approx(-2.0 + u + 9.0 * u * u).epsilon(1e-11));
     CHECK(c.second == doctest::Approx(1.0 + 18.0 * u).epsilon(1e-10));
+  }
+}
+
+TEST_CASE("the interval lookup finds the Hermite cubic of u's interval, on clustered knots, at knots and between") {
+  // Knots clustered 1000:1 (as a measured profile's flange against its tread): many grid cells
+  // hold no knot, some hold dozens.
+  std::vector<double> x;
+  for (int i = 0; i <= 40; ++i) x.push_back(-0.03 + 0.0005 * i * i / 40.0);
+  for (int i = 1; i <= 10; ++i) x.push_back(x.back() + 0.008 * i);
+  std::vector<double> y, m;
+  for (double xi : x) {
+    y.push_back(std::sin(60.0 * xi));
+    m.push_back(60.0 * std::cos(60.0 * xi));
+  }
+  const PiecewiseCubic curve(x, y, m);
+  const auto reference = [&](double u) {  // bisection and the Hermite basis, independently
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin() + 1, x.end() - 1, u) - x.begin()) - 1;
+    const double h = x[i + 1] - x[i], t = (u - x[i]) / h;
+    const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t), h01 = t * t * (3 - 2 * t),
+                 h11 = t * t * (t - 1);
+    return h00 * y[i] + h10 * h * m[i] + h01 * y[i + 1] + h11 * h * m[i + 1];
+  };
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> us(x.begin(), x.end());
+  for (double xi : x) {
+    us.push_back(std::nextafter(xi, -1.0));
+    us.push_back(std::nextafter(xi, 1.0));
+  }
+  for (int k = 0; k < 20000; ++k) us.push_back(x.front() + (x.back() - x.front()) * unit(gen));
+  for (double u : us) {
+    if (u < x.front() || u > x.back()) continue;
+    CAPTURE(u);
+    CHECK(curve.evaluate(u).value == doctest::Approx(reference(u)).epsilon(1e-12).scale(1.0));
   }
 }
 

@@ -7,6 +7,14 @@
 #include <limits>
 #include <type_traits>
 
+/// Forces inlining of the small functions of the contact search's inner loop (a profile or rail
+/// sample returned through memory otherwise costs a store-to-load stall per call).
+#if defined(__GNUC__) || defined(__clang__)
+#define WHEELRAIL_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define WHEELRAIL_ALWAYS_INLINE inline
+#endif
+
 namespace wheelrail {
 
 namespace detail {

@@ -118,9 +118,9 @@ struct CandidateSurfaces {
 inline void sin_cos_near(double angle, double base, double base_sin, double base_cos, double& sn, double& cs) noexcept {
   const double delta = angle - base;
   if (std::abs(delta) <= 1e-3) {
-    const double d2 = delta * delta;
-    const double sd = delta * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-    const double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    const double d2 = delta * delta;  // Taylor series, Horner form (reciprocals: no division)
+    const double sd = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+    const double cd = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
     sn = base_sin * cd + base_cos * sd;
     cs = base_cos * cd - base_sin * sd;
   } else {
@@ -286,26 +286,36 @@ class ContactDetector {
   [[nodiscard]] std::array<ContactPoint<Scalar>, 4> detect_wheelset(const WheelsetPose<Scalar>& pose,
                                                                     WheelsetContactState& state) const noexcept {
     std::array<ContactPoint<Scalar>, 4> out;
+    detect_wheelset_into(pose, state, [&](std::size_t k) -> ContactPoint<Scalar>& { return out[k]; });
+    return out;
+  }
+
+  /// detect_wheelset() writing candidate k's result into point_of(k), a ContactPoint<Scalar>&
+  /// (e.g. a member of the caller's own per-candidate record: no copies).
+  template <class Scalar, class PointOf>
+  void detect_wheelset_into(const WheelsetPose<Scalar>& pose, WheelsetContactState& state,
+                            PointOf&& point_of) const noexcept {
     if constexpr (std::is_same_v<Scalar, double>) {
       detail::WheelsetFrame<double> frame;
       const bool valid = detail::wheelset_frame(pose, frame);
       for (std::size_t k = 0; k < 4; ++k) {
-        out[k].side = candidate_side(k);
-        out[k].piece = candidate_piece(k);
+        ContactPoint<double>& out = point_of(k);
+        out = ContactPoint<double>{};
+        out.side = candidate_side(k);
+        out.piece = candidate_piece(k);
         if (!valid) {
-          out[k].status = ContactStatus::invalid_input;
+          out.status = ContactStatus::invalid_input;
           continue;
         }
         Vector4d q;
         Matrix4d jacobian;
-        solve(out[k].side, out[k].piece, frame, state.candidates[k], q, jacobian, out[k]);
+        solve(out.side, out.piece, frame, state.candidates[k], q, jacobian, out);
       }
     } else {
       for (std::size_t k = 0; k < 4; ++k) {
-        out[k] = detect(candidate_side(k), candidate_piece(k), pose, state.candidates[k]);
+        point_of(k) = detect(candidate_side(k), candidate_piece(k), pose, state.candidates[k]);
       }
     }
-    return out;
   }
 
   /// One candidate with the derivatives of its result with respect to the six wheelset
@@ -575,24 +585,33 @@ class ContactDetector {
     v.lookup = rail(side).lookup(q[0], v.rail);
     v.height = rail_profile_->evaluate(q[1]);
     v.radius = wheel_profile_->evaluate(piece, q[3]);
-    const double lateral = sg * q[1];
-    const Vector3<double> p_r = (r.position - w.centre) + lateral * r.frame.col(1) + v.height.value * r.frame.col(2);
-    v.t_s = r.d_position + lateral * r.d_frame.col(1) + v.height.value * r.d_frame.col(2);
-    v.t_u = sg * r.frame.col(1) + v.height.first * r.frame.col(2);
     v.angle = q[2];
     v.angle_sin = sn;
     v.angle_cos = cs;
-    const Vector3<double> rho = sn * w.forward - cs * w.up;
-    const Vector3<double> p_w = (sg * (half_spacing_ + q[3])) * w.axle + v.radius.value * rho;
-    v.wheel_normal = rho - (sg * v.radius.first) * w.axle;
-    const Vector3<double> d = p_w - p_r;
-    f[0] = v.wheel_normal.dot(v.t_s);
-    f[1] = v.wheel_normal.dot(v.t_u);
-    f[2] = d.dot(v.t_s);
-    f[3] = d.dot(v.t_u);
-    v.rail_point = p_r + w.centre;
-    v.wheel_point = p_w + w.centre;
-    return f.allFinite();
+    // Component loops: 3-vectors map badly onto SSE2 packets.
+    const double lateral = sg * q[1], h = v.height.value, h1 = v.height.first;
+    const double axial = sg * (half_spacing_ + q[3]), radius = v.radius.value, slope = sg * v.radius.first;
+    double f0 = 0.0, f1 = 0.0, f2 = 0.0, f3 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double p_r = (r.position[i] - w.centre[i]) + lateral * r.frame(i, 1) + h * r.frame(i, 2);
+      const double t_s = r.d_position[i] + lateral * r.d_frame(i, 1) + h * r.d_frame(i, 2);
+      const double t_u = sg * r.frame(i, 1) + h1 * r.frame(i, 2);
+      const double rho = sn * w.forward[i] - cs * w.up[i];
+      const double p_w = axial * w.axle[i] + radius * rho;
+      const double m_w = rho - slope * w.axle[i];
+      const double d = p_w - p_r;
+      f0 += m_w * t_s;
+      f1 += m_w * t_u;
+      f2 += d * t_s;
+      f3 += d * t_u;
+      v.t_s[i] = t_s;
+      v.t_u[i] = t_u;
+      v.wheel_normal[i] = m_w;
+      v.rail_point[i] = p_r + w.centre[i];
+      v.wheel_point[i] = p_w + w.centre[i];
+    }
+    f << f0, f1, f2, f3;
+    return std::isfinite(f0) && std::isfinite(f1) && std::isfinite(f2) && std::isfinite(f3);
   }
 
   /// The two surfaces at q, each side differentiated by Jet<double, 2> in its own parameters
@@ -744,9 +763,10 @@ class ContactDetector {
     const auto converged = [&](double size) {
       if (size < settings_.tolerance) return true;
       if (!(settings_.separated_tolerance > 0.0)) return false;
-      const Vector3<double> n = values.t_s.cross(values.t_u);
+      const Vector3<double> n = values.t_s.cross(values.t_u);  // |n| gap_true = gap
       const double gap = side_sign(side) * (values.wheel_point - values.rail_point).dot(n);
-      return gap > 0.0 && size * n.norm() < settings_.separated_tolerance * gap;
+      const double allowed = settings_.separated_tolerance * gap;
+      return gap > 0.0 && size * size * n.squaredNorm() < allowed * allowed;
     };
     Vector4d f, f_trial;
     ++iterations;

@@ -152,10 +152,10 @@ class WheelRailContact {
                                                        const WheelsetVelocity<Scalar>& velocity,
                                                        State& state) const noexcept {
     WheelsetContactResult<Scalar> out;
-    const std::array<ContactPoint<Scalar>, 4> points = detector_.detect_wheelset(pose, state.contact);
+    detector_.detect_wheelset_into(pose, state.contact,
+                                   [&](std::size_t k) -> ContactPoint<Scalar>& { return out.candidates[k].point; });
     for (std::size_t k = 0; k < 4; ++k) {
       CandidateContact<Scalar>& c = out.candidates[k];
-      c.point = points[k];
       evaluate_forces(pose, velocity, state.normal[k], c);
       out.force += c.force;
       out.moment += c.moment;

@@ -81,7 +81,7 @@ class RailProfile {
 
   /// Height above the crown, dh/du and d2h/du2 at u (on the piece that serves u).
   template <class Scalar>
-  [[nodiscard]] CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
+  [[nodiscard]] WHEELRAIL_ALWAYS_INLINE CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
     return curves_[piece_at(value_of(u))].evaluate(u);
   }
 

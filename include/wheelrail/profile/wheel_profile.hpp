@@ -177,13 +177,13 @@ class WheelProfile {
 
   /// Radius, dr/du and d2r/du2 of one piece at u (continued straight beyond its points).
   template <class Scalar>
-  [[nodiscard]] CurveSample<Scalar> evaluate(WheelPiece piece, const Scalar& u) const noexcept {
+  [[nodiscard]] WHEELRAIL_ALWAYS_INLINE CurveSample<Scalar> evaluate(WheelPiece piece, const Scalar& u) const noexcept {
     return piece == WheelPiece::tread ? tread_.evaluate(u) : flange_.evaluate(u);
   }
 
   /// The wheel surface: the active piece at u.
   template <class Scalar>
-  [[nodiscard]] CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
+  [[nodiscard]] WHEELRAIL_ALWAYS_INLINE CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
     return evaluate(active_piece(u), u);
   }
 

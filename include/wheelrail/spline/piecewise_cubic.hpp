@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -58,13 +59,26 @@ class PiecewiseCubic {
       c[2] = (3.0 * delta - 2.0 * slopes[i] - slopes[i + 1]) / h;
       c[3] = (slopes[i] + slopes[i + 1] - 2.0 * delta) / (h * h);
     }
+    // The interval lookup's grid: cells of equal width, each with the interval holding its left
+    // edge, so that finding u's interval is a step or two from its cell's (O(1), no branchy
+    // bisection in the contact search's inner loop).
+    const std::size_t intervals = x.size() - 1;
+    const std::size_t cells = std::clamp<std::size_t>(4 * intervals, 8, 1u << 16);
+    inverse_cell_ = static_cast<double>(cells) / (x.back() - x.front());
+    cell_first_.resize(cells);
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < cells; ++k) {
+      const double edge = x.front() + static_cast<double>(k) / inverse_cell_;
+      while (i + 1 < intervals && x[i + 1] <= edge) ++i;
+      cell_first_[k] = static_cast<std::uint32_t>(i);
+    }
   }
 
   /// Value, slope and curvature at u. Inside [x_min, x_max] the cubic of the interval that
   /// holds u (found in O(log n)); outside, the straight extension of the end value and slope,
   /// so a Newton iterate that strays off the profile still sees a smooth, finite curve.
   template <class Scalar>
-  [[nodiscard]] CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
+  [[nodiscard]] WHEELRAIL_ALWAYS_INLINE CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {
     const double uv = value_of(u);
     if (uv != uv) {  // NaN in: a finite sample out; the caller's status check rejects the NaN iterate
       return {Scalar(end_values_[0]), Scalar(end_slopes_[0]), Scalar(0.0)};
@@ -96,13 +110,22 @@ class PiecewiseCubic {
   [[nodiscard]] std::span<const double> knots() const noexcept { return x_; }
 
  private:
-  /// Index i of the interval [x_i, x_{i+1}] holding u, for x_min <= u <= x_max.
-  [[nodiscard]] std::size_t interval(double u) const noexcept {
-    const auto it = std::upper_bound(x_.begin() + 1, x_.end() - 1, u);
-    return static_cast<std::size_t>(it - x_.begin()) - 1;
+  /// Index i of the interval [x_i, x_{i+1}] holding u, for x_min <= u <= x_max (the last one
+  /// for u = x_max): from the grid cell's interval, a short scan either way (the back step
+  /// covers a cell edge that rounding put past u).
+  [[nodiscard]] WHEELRAIL_ALWAYS_INLINE std::size_t interval(double u) const noexcept {
+    const std::size_t last = x_.size() - 2;
+    const std::size_t cell =
+        std::min(static_cast<std::size_t>((u - x_.front()) * inverse_cell_), cell_first_.size() - 1);
+    std::size_t i = cell_first_[cell];
+    while (i < last && x_[i + 1] <= u) ++i;
+    while (i > 0 && x_[i] > u) --i;
+    return i;
   }
 
   std::vector<double> x_;
+  std::vector<std::uint32_t> cell_first_;
+  double inverse_cell_ = 1.0;
   std::vector<double> coefficients_;  // c0..c3 per interval
   double end_slopes_[2];
   double end_values_[2];
