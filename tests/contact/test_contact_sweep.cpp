@@ -3,6 +3,7 @@
 #include <ceres/jet.h>
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -323,6 +324,67 @@ TEST_CASE("wheelrail-geometry: S1002 on 60E1 (1:40) shows the jump towards the f
   CHECK(sweep.amplitudes[5] == doctest::Approx(0.003));
   CHECK(sweep.conicity[5] > 0.12);
   CHECK(sweep.conicity[5] < 0.25);
+}
+
+TEST_CASE("rigid contact finds the deepest branch through the S1002 / 60E1 jump, as a brute-force gap scan does") {
+  // Independent check: the wheel's lowest circle points against the rail head's cross-section
+  // (global y -> z, 10 um samples), the touching point being the smallest vertical gap. Where
+  // the gap has two local minima (the jump towards the flange root), a warm-started search
+  // alone stays on its branch; the rigid solve must report the deeper one.
+  geometry_tool::Options o;
+  o.wheel = "s1002";
+  o.rail = "60e1";
+  const WheelProfile<> wheel = geometry_tool::load_wheel(o);
+  const RailProfile<> rail = geometry_tool::load_rail(o);
+  const double rail_spacing = rail_spacing_for_gauge(rail, o.gauge);
+  const double wheel_spacing = o.back_to_back - 2.0 * wheel.flange_back_u();
+  RailOptions rails;
+  rails.rail_spacing = rail_spacing;
+  rails.inclination = o.inclination;
+  rails.node_spacing = 1.0;
+  rails.table_step = 0.05;
+  const Track track = build_track<>(Centreline({Segment::straight(20.0)}, VerticalProfile{}, rail_spacing),
+                                    IrregularityChannels{}, rails);
+  const ContactDetector detector(track.left(), track.right(), rail, wheel, wheel_spacing);
+  const Vector3<double> centre(10.0, 0.0, wheel.nominal_radius());
+  RailSample<double> r;
+  (void)track.left().lookup(10.0, r);
+  std::vector<std::pair<double, double>> head;  // global (y, z) of the left rail's surface
+  for (double u = rail.u_min(); u <= rail.u_max(); u += 1e-5) {
+    const Vector3<double> p = r.position + u * r.frame.col(1) + rail.evaluate(u).value * r.frame.col(2);
+    head.emplace_back(p[1], p[2]);
+  }
+  std::sort(head.begin(), head.end());
+  RigidContactState state;
+  int jumps = 0;
+  double previous_u = 0.0;
+  for (int i = 0; i <= 15; ++i) {
+    const double y = 1e-4 * i;
+    CAPTURE(y);
+    const RigidContactResult result = solve_rigid_contact(detector, centre, y, 0.0, state);
+    REQUIRE(result.converged);
+    const Matrix3<double> rotation = detail::yaw_roll_rotation(0.0, result.roll);
+    const Vector3<double> c = centre + Vector3<double>(0.0, y, result.dz);
+    double gap = HUGE_VAL, at = 0.0;
+    for (double u = -0.03; u <= 0.04; u += 1e-5) {
+      const Vector3<double> p = c + (0.5 * wheel_spacing + u) * rotation.col(1) -
+                                wheel.evaluate(wheel.active_piece(u), u).value * rotation.col(2);
+      const auto it = std::lower_bound(head.begin(), head.end(), std::make_pair(p[1], -HUGE_VAL));
+      if (it == head.begin() || it == head.end()) continue;
+      const auto before = it - 1;
+      const double z =
+          before->second + (p[1] - before->first) / (it->first - before->first) * (it->second - before->second);
+      if (p[2] - z < gap) {
+        gap = p[2] - z;
+        at = u;
+      }
+    }
+    CHECK(gap > -1e-8);  // nothing overlaps where the solve says the wheels just touch
+    CHECK(result.wheels[0].point.u_w == doctest::Approx(at).scale(1.0).epsilon(5e-5));
+    if (i > 0 && previous_u - result.wheels[0].point.u_w > 0.005) ++jumps;
+    previous_u = result.wheels[0].point.u_w;
+  }
+  CHECK(jumps == 1);  // one jump of more than 5 mm towards the flange root, within 1.5 mm of centre
 }
 
 TEST_CASE("wheelrail-geometry rejects bad command lines with a clear message") {

@@ -24,8 +24,8 @@
 // Levenberg-Marquardt where it fails, and a 1D bracketing fallback for near-conformal contact.
 // Warm start: the caller's CandidateState. Its s_r first follows the wheelset centre's travel
 // along the heading since that solution; then a simplified Newton iteration reuses the inverse
-// Jacobian stored there (residuals in double only, Broyden's rank-one update where it would
-// otherwise go on), accepted while every step lowers the merit and halves; where it does not,
+// Jacobian stored there (residuals in double only; Broyden's rank-one update after each step),
+// accepted while every step lowers the merit and halves; where it does not,
 // Newton with a fresh Jet Jacobian takes over. A separated candidate converges at a fraction of
 // its gap (its gap error is of second order). Cold start: a scan over the piece's active range
 // for the wheel circle closest to the rail head, then Newton (and two further starts if needed).
@@ -144,12 +144,18 @@ template <class T>
     }
   }
   const Vector3<T> a = pose.rotation.col(1);
-  const T a_norm = safe_sqrt(T(a.squaredNorm()));
+  const T a_norm2 = a.squaredNorm();
   // x_w = a x z_global = (a_y, -a_x, 0) / |.|
-  const T horizontal = safe_hypot(a[0], a[1]);
-  if (!(value_of(a_norm) > 1e-12) || !(value_of(horizontal) > 1e-6 * value_of(a_norm))) return false;
-  frame.axle = a / a_norm;
-  frame.forward = Vector3<T>(a[1] / horizontal, -a[0] / horizontal, T(0.0));
+  const T horizontal2 = a[0] * a[0] + a[1] * a[1];
+  if (!(value_of(a_norm2) > 1e-24) || !(value_of(horizontal2) > 1e-12 * value_of(a_norm2))) return false;
+  if constexpr (std::is_same_v<T, double>) {
+    // a rotation's column is a unit vector to rounding: no normalisation needed there
+    frame.axle = std::abs(a_norm2 - 1.0) < 1e-14 ? a : Vector3<T>(a / std::sqrt(a_norm2));
+  } else {
+    frame.axle = a / safe_sqrt(a_norm2);
+  }
+  const T inverse_horizontal = T(1.0) / safe_sqrt(horizontal2);
+  frame.forward = Vector3<T>(a[1] * inverse_horizontal, -a[0] * inverse_horizontal, T(0.0));
   frame.up = frame.forward.cross(frame.axle);
   return true;
 }
@@ -799,21 +805,17 @@ class ContactDetector {
       if (!evaluate_values(side, piece, frame, trial, f_trial, values, true)) return false;
       const double phi_trial = merit(f_trial);
       if (!(phi_trial < phi || phi_trial < negligible)) return false;
-      Vector4d next = -(inverse * f_trial);
-      // Where the iteration would go on, Broyden's update of the inverse (Sherman-Morrison): the
-      // secant condition H y = dq along this step keeps H close to the moving J^-1 (for steps
-      // well above rounding, 10 nm).
-      if (size > 1e-8 && !converged(step_size(next))) {
+      // Broyden's update of the inverse (Sherman-Morrison): the secant condition H y = dq along
+      // this step keeps H close to the moving J^-1 (for steps well above rounding, 10 nm).
+      if (size > 1e-8) {
         const Vector4d dq = trial - q;
         const Vector4d y = f_trial - f;
         const Vector4d hy = inverse * y;
         const Eigen::Matrix<double, 1, 4> dqh = dq.transpose() * inverse;
         const double denominator = dq.dot(hy);
-        if (std::abs(denominator) > 1e-3 * dq.squaredNorm()) {
-          inverse += ((dq - hy) / denominator) * dqh;
-          next = -(inverse * f_trial);
-        }
+        if (std::abs(denominator) > 1e-3 * dq.squaredNorm()) inverse += ((dq - hy) / denominator) * dqh;
       }
+      const Vector4d next = -(inverse * f_trial);
       q = trial;
       q_eval = trial;
       f = f_trial;

@@ -73,7 +73,7 @@ struct ContactPoint {
   Scalar rail_curvature_lateral{0.0};
   Scalar wheel_curvature_rolling{0.0};
   Scalar wheel_curvature_lateral{0.0};
-  int iterations = 0;  ///< Newton iterations used (including the cold-start trials)
+  int iterations = 0;  ///< residual evaluations used, with or without the Jacobian (cold-start trials included)
 
   [[nodiscard]] bool in_contact() const noexcept { return status == ContactStatus::in_contact; }
 };

@@ -126,33 +126,66 @@ template <class Detector>
     ok = evaluate(dz, roll, g, dg, points, active);
   }
   int iteration = 0;
-  while (ok && iteration < options.max_iterations && g.cwiseAbs().maxCoeff() > options.tolerance) {
-    ++iteration;
-    const double det = dg.determinant();
-    if (!(std::abs(det) > 1e-14)) break;
-    Eigen::Vector2d step = -dg.inverse() * g;
-    const double scale = std::min({1.0, options.max_dz_step / std::max(std::abs(step[0]), 1e-300),
-                                   options.max_roll_step / std::max(std::abs(step[1]), 1e-300)});
-    step *= scale;
-    // Backtracking: the largest penetration is a max of smooth functions (tread vs flange), so
-    // a full step may overshoot where the active candidate changes.
-    double alpha = 1.0;
-    bool accepted = false;
-    for (int k = 0; k < 12; ++k) {
-      if (evaluate(dz + alpha * step[0], roll + alpha * step[1], g_trial, dg_trial, points_trial, active_trial) &&
-          g_trial.cwiseAbs().maxCoeff() < (1.0 - 1e-4 * alpha) * g.cwiseAbs().maxCoeff()) {
-        accepted = true;
-        break;
+  const auto converged = [&] { return g.cwiseAbs().maxCoeff() <= options.tolerance; };
+  // A warm start follows its own branch of the contact: where a deeper one has appeared (the
+  // contact jump, e.g. S1002 towards its flange root, where the gap has two local minima),
+  // searches started every millimetre along each piece at the converged pose find it; the
+  // iteration then goes on from the deepest (at most twice).
+  const auto deeper_branch = [&]() {
+    WheelsetPose<double> pose;
+    pose.position = nominal_centre + Vector3<double>(0.0, y, dz);
+    pose.rotation = detail::yaw_roll_rotation(yaw, roll);
+    bool deeper = false;
+    for (int k = 0; k < 4; ++k) {
+      const int w = k / 2;
+      const ContactPoint<double>& current = points[static_cast<std::size_t>(k)];
+      const auto range = detector.active_range(current.piece);
+      double best = g[w] + 1e-9;
+      for (double u = range[0] + 5e-4; u < range[1]; u += 1e-3) {
+        CandidateState start{current.s_r, current.u_r + (u - current.u_w), 0.0, u, true};
+        const ContactPoint<double> c = detector.detect(current.side, current.piece, pose, start);
+        if (detail::usable(detector, c) && c.penetration > best) {
+          best = c.penetration;
+          state.candidates.candidates[static_cast<std::size_t>(k)] = start;
+          deeper = true;
+        }
       }
-      alpha *= 0.5;
     }
-    if (!accepted) break;
-    dz += alpha * step[0];
-    roll += alpha * step[1];
-    g = g_trial;
-    dg = dg_trial;
-    points = points_trial;
-    active = active_trial;
+    return deeper;
+  };
+  for (int restart = 0; ok && restart < 3; ++restart) {
+    if (restart > 0) {
+      if (!converged() || !deeper_branch()) break;
+      ok = evaluate(dz, roll, g, dg, points, active);
+    }
+    while (ok && iteration < options.max_iterations && g.cwiseAbs().maxCoeff() > options.tolerance) {
+      ++iteration;
+      const double det = dg.determinant();
+      if (!(std::abs(det) > 1e-14)) break;
+      Eigen::Vector2d step = -dg.inverse() * g;
+      const double scale = std::min({1.0, options.max_dz_step / std::max(std::abs(step[0]), 1e-300),
+                                     options.max_roll_step / std::max(std::abs(step[1]), 1e-300)});
+      step *= scale;
+      // Backtracking: the largest penetration is a max of smooth functions (tread vs flange), so
+      // a full step may overshoot where the active candidate changes.
+      double alpha = 1.0;
+      bool accepted = false;
+      for (int k = 0; k < 12; ++k) {
+        if (evaluate(dz + alpha * step[0], roll + alpha * step[1], g_trial, dg_trial, points_trial, active_trial) &&
+            g_trial.cwiseAbs().maxCoeff() < (1.0 - 1e-4 * alpha) * g.cwiseAbs().maxCoeff()) {
+          accepted = true;
+          break;
+        }
+        alpha *= 0.5;
+      }
+      if (!accepted) break;
+      dz += alpha * step[0];
+      roll += alpha * step[1];
+      g = g_trial;
+      dg = dg_trial;
+      points = points_trial;
+      active = active_trial;
+    }
   }
   result.iterations = iteration;
   result.dz = dz;
