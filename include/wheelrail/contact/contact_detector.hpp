@@ -24,7 +24,7 @@
 // Levenberg-Marquardt where it fails, and a 1D bracketing fallback for near-conformal contact.
 // Warm start: the caller's CandidateState. Its s_r first follows the wheelset centre's travel
 // along the heading since that solution; then a simplified Newton iteration reuses the inverse
-// Jacobian stored there (residuals in double only; Broyden's rank-one update after each step),
+// Jacobian stored there (residuals in double only; Broyden's rank-one updates keep it current),
 // accepted while every step lowers the merit and halves; where it does not,
 // Newton with a fresh Jet Jacobian takes over. A separated candidate converges at a fraction of
 // its gap (its gap error is of second order). Cold start: a scan over the piece's active range
@@ -806,16 +806,21 @@ class ContactDetector {
       const double phi_trial = merit(f_trial);
       if (!(phi_trial < phi || phi_trial < negligible)) return false;
       // Broyden's update of the inverse (Sherman-Morrison): the secant condition H y = dq along
-      // this step keeps H close to the moving J^-1 (for steps well above rounding, 10 nm).
-      if (size > 1e-8) {
+      // this step keeps H close to the moving J^-1. Made after steps above 1 um (large motion
+      // moves J fastest), and after smaller ones (above rounding, 10 nm) where the iteration
+      // would otherwise go on.
+      Vector4d next = -(inverse * f_trial);
+      if (size > 1e-6 || (size > 1e-8 && !converged(step_size(next)))) {
         const Vector4d dq = trial - q;
         const Vector4d y = f_trial - f;
         const Vector4d hy = inverse * y;
         const Eigen::Matrix<double, 1, 4> dqh = dq.transpose() * inverse;
         const double denominator = dq.dot(hy);
-        if (std::abs(denominator) > 1e-3 * dq.squaredNorm()) inverse += ((dq - hy) / denominator) * dqh;
+        if (std::abs(denominator) > 1e-3 * dq.squaredNorm()) {
+          inverse += ((dq - hy) / denominator) * dqh;
+          next = -(inverse * f_trial);
+        }
       }
-      const Vector4d next = -(inverse * f_trial);
       q = trial;
       q_eval = trial;
       f = f_trial;

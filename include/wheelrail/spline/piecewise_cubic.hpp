@@ -66,6 +66,7 @@ class PiecewiseCubic {
     const std::size_t cells = std::clamp<std::size_t>(4 * intervals, 8, 1u << 16);
     inverse_cell_ = static_cast<double>(cells) / (x.back() - x.front());
     cell_first_.resize(cells);
+    last_cell_ = static_cast<std::int64_t>(cells) - 1;
     std::size_t i = 0;
     for (std::size_t k = 0; k < cells; ++k) {
       const double edge = x.front() + static_cast<double>(k) / inverse_cell_;
@@ -115,9 +116,9 @@ class PiecewiseCubic {
   /// covers a cell edge that rounding put past u).
   [[nodiscard]] WHEELRAIL_ALWAYS_INLINE std::size_t interval(double u) const noexcept {
     const std::size_t last = x_.size() - 2;
-    const std::size_t cell =
-        std::min(static_cast<std::size_t>((u - x_.front()) * inverse_cell_), cell_first_.size() - 1);
-    std::size_t i = cell_first_[cell];
+    // a signed conversion (one instruction; u >= x_min here, so the index is not negative)
+    const std::int64_t cell = std::min(static_cast<std::int64_t>((u - x_.front()) * inverse_cell_), last_cell_);
+    std::size_t i = cell_first_[static_cast<std::size_t>(cell)];
     while (i < last && x_[i + 1] <= u) ++i;
     while (i > 0 && x_[i] > u) --i;
     return i;
@@ -126,6 +127,7 @@ class PiecewiseCubic {
   std::vector<double> x_;
   std::vector<std::uint32_t> cell_first_;
   double inverse_cell_ = 1.0;
+  std::int64_t last_cell_ = 0;
   std::vector<double> coefficients_;  // c0..c3 per interval
   double end_slopes_[2];
   double end_values_[2];

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <ostream>
@@ -83,7 +84,9 @@ class RailDatabase {
       fill_constant(nodes_.back(), out);
       return RailLookup::after_end;
     }
-    const std::size_t k = std::min(static_cast<std::size_t>(x), last - 1);
+    // signed conversion: one instruction (x >= 0 here)
+    const std::size_t k =
+        static_cast<std::size_t>(std::min(static_cast<std::int64_t>(x), static_cast<std::int64_t>(last) - 1));
     const Scalar w = (s - (s0_ + static_cast<double>(k) * step_)) * inverse_step_;
     // The 24 tabulated values of a node are contiguous (static_asserts below): one loop the
     // compiler vectorises for double.
