@@ -54,28 +54,30 @@ template <class Scalar>
   const Scalar& sx = in.longitudinal;
   const Scalar& sy = in.lateral;
   const Scalar ab = a * b;
-  const Scalar s = safe_hypot(sx, sy);
+  const Scalar sqrt_ab = safe_sqrt(ab);
+  // C_jj = |(C11 sx, C22 sy)| / |(sx, sy)|: one root of the ratio of the squares
+  const Scalar s2 = sx * sx + sy * sy;
   Scalar c_jj;
-  if (value_of(s) > 0.0) {
-    c_jj = safe_hypot(Scalar(c.c11 * sx), Scalar(c.c22 * sy)) / s;
+  if (value_of(s2) > 0.0) {
+    c_jj = safe_sqrt(Scalar((c.c11 * c.c11 * sx * sx + c.c22 * c.c22 * sy * sy) / s2));
   } else {
     c_jj = value_of(in.spin) != 0.0 ? c.c22 : c.c11;  // direction of s_C: pure spin acts laterally
   }
-  const Scalar mu_n = friction * in.normal_force;
-  const Scalar epsilon = shear_modulus * 3.14159265358979323846 * ab * c_jj * s_c / (4.0 * mu_n);
+  const Scalar inverse_mu_n = 1.0 / (friction * in.normal_force);
+  const Scalar epsilon = (shear_modulus * 3.14159265358979323846 / 4.0) * ab * c_jj * s_c * inverse_mu_n;
   const Scalar ka_eps = k_a * epsilon;
   const Scalar force_per_creep =
       (0.5 * shear_modulus) * ab * c_jj * (k_a / (1.0 + ka_eps * ka_eps) + k_s * atan_over_x(Scalar(k_s * epsilon)));
 
   const Scalar k_spin = 1.0 + 6.3 * (1.0 - exp(Scalar(-a / b)));
-  const Scalar eps_m = (8.0 / 3.0) * shear_modulus * b * safe_sqrt(ab) * c.c23 * s_yc / (mu_n * k_spin);
+  const Scalar eps_m = (8.0 / 3.0) * shear_modulus * b * sqrt_ab * c.c23 * s_yc * inverse_mu_n / k_spin;
   const Scalar e2 = eps_m * eps_m;
-  const Scalar delta = (e2 - 1.0) / (e2 + 1.0);
-  const Scalar one_e2 = 1.0 + e2;
-  const Scalar km_over_eps =
-      delta * delta * delta / 3.0 - delta * delta / 2.0 + 1.0 / 6.0 - (8.0 / 3.0) * e2 / (one_e2 * one_e2 * one_e2);
+  const Scalar inverse_one_e2 = 1.0 / (1.0 + e2);
+  const Scalar delta = (e2 - 1.0) * inverse_one_e2;
+  const Scalar km_over_eps = delta * delta * delta / 3.0 - delta * delta / 2.0 + 1.0 / 6.0 -
+                             (8.0 / 3.0) * e2 * inverse_one_e2 * inverse_one_e2 * inverse_one_e2;
   const Scalar direction = value_of(s_c) > 0.0 ? Scalar(abs(s_yc) / s_c) : Scalar(1.0);
-  const Scalar f_spin = -1.5 * shear_modulus * ab * safe_sqrt(ab) * c.c23 * in.spin * km_over_eps * direction;
+  const Scalar f_spin = -1.5 * shear_modulus * ab * sqrt_ab * c.c23 * in.spin * km_over_eps * direction;
 
   return {Scalar(-force_per_creep * sx), Scalar(-(force_per_creep * sy + f_spin)), Scalar(0.0)};
 }

@@ -156,7 +156,7 @@ class WheelRailContact {
                                    [&](std::size_t k) -> ContactPoint<Scalar>& { return out.candidates[k].point; });
     for (std::size_t k = 0; k < 4; ++k) {
       CandidateContact<Scalar>& c = out.candidates[k];
-      evaluate_forces(pose, velocity, state.normal[k], c);
+      forces_into_fresh(pose, velocity, state.normal[k], c);  // out is freshly zeroed
       out.force += c.force;
       out.moment += c.moment;
       if (c.active) ++out.active_count;
@@ -169,13 +169,26 @@ class WheelRailContact {
   template <class Scalar>
   void evaluate_forces(const WheelsetPose<Scalar>& pose, const WheelsetVelocity<Scalar>& velocity,
                        typename NormalLawT::State& normal_state, CandidateContact<Scalar>& c) const noexcept {
-    const ContactPoint<Scalar>& p = c.point;
     c.creepages = {};
     c.normal = {};
     c.creep = {};
     c.force.setZero();
     c.moment.setZero();
     c.active = false;
+    forces_into_fresh(pose, velocity, normal_state, c);
+  }
+
+  [[nodiscard]] const Detector& detector() const noexcept { return detector_; }
+  [[nodiscard]] const NormalLawT& normal_law() const noexcept { return normal_law_; }
+  [[nodiscard]] const CreepLawT& creep_law() const noexcept { return creep_law_; }
+  [[nodiscard]] double creepage_speed_floor() const noexcept { return speed_floor_; }
+
+ private:
+  /// evaluate_forces() for a candidate record whose outputs are still zero (a fresh result).
+  template <class Scalar>
+  void forces_into_fresh(const WheelsetPose<Scalar>& pose, const WheelsetVelocity<Scalar>& velocity,
+                         typename NormalLawT::State& normal_state, CandidateContact<Scalar>& c) const noexcept {
+    const ContactPoint<Scalar>& p = c.point;
     const ContactCurvatures<Scalar> curvatures{p.rail_curvature_rolling, p.rail_curvature_lateral,
                                                p.wheel_curvature_rolling, p.wheel_curvature_lateral};
     if (!p.in_contact()) {
@@ -207,12 +220,6 @@ class WheelRailContact {
     c.active = true;
   }
 
-  [[nodiscard]] const Detector& detector() const noexcept { return detector_; }
-  [[nodiscard]] const NormalLawT& normal_law() const noexcept { return normal_law_; }
-  [[nodiscard]] const CreepLawT& creep_law() const noexcept { return creep_law_; }
-  [[nodiscard]] double creepage_speed_floor() const noexcept { return speed_floor_; }
-
- private:
   Detector detector_;
   NormalLawT normal_law_;
   CreepLawT creep_law_;
