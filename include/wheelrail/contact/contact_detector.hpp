@@ -744,6 +744,11 @@ class ContactDetector {
     return -cholesky_solve(damped, jacobian.transpose() * w.asDiagonal() * f);
   }
 
+  /// The convergence measure of a step: its largest component in metres (s_w scaled by the radius).
+  [[nodiscard]] double step_size(const Vector4d& step) const noexcept {
+    return std::max({std::abs(step[0]), std::abs(step[1]), radius_scale_ * std::abs(step[2]), std::abs(step[3])});
+  }
+
   /// Largest lateral step (m, on u_r and u_w) that the simplified Newton iteration takes with the
   /// previous solution's Jacobian (longitudinal steps, which a rolling wheelset makes every call,
   /// up to max_longitudinal_step); a larger correction goes to newton() with a fresh Jacobian.
@@ -760,9 +765,6 @@ class ContactDetector {
     const RailDb& db = rail(side);
     Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> inverse(state.inverse_jacobian.data());
     constexpr double negligible = 1e-24;
-    const auto step_size = [&](const Vector4d& step) {
-      return std::max({std::abs(step[0]), std::abs(step[1]), radius_scale_ * std::abs(step[2]), std::abs(step[3])});
-    };
     // Converged: the step below the tolerance, or, for a separated candidate, below
     // separated_tolerance times its gap (the gap is stationary at the solution: its error is of
     // second order in the step). `values` are those at the iterate the step starts from.
@@ -861,7 +863,7 @@ class ContactDetector {
       scale = std::min(scale, settings_.max_longitudinal_step / std::max(radius_scale_ * std::abs(step[2]), 1e-300));
       scale = std::min(scale, settings_.max_lateral_step / std::max(std::abs(step[3]), 1e-300));
       step *= scale;
-      return std::max({std::abs(step[0]), std::abs(step[1]), radius_scale_ * std::abs(step[2]), std::abs(step[3])});
+      return step_size(step);
     };
     const auto try_point = [&](const Vector4d& candidate, double sufficient) {
       Vector4d trial = candidate;
