@@ -76,7 +76,7 @@ class PiecewiseCubic {
   }
 
   /// Value, slope and curvature at u. Inside [x_min, x_max] the cubic of the interval that
-  /// holds u (found in O(log n)); outside, the straight extension of the end value and slope,
+  /// holds u (found in O(1) from a grid); outside, the straight extension of the end value and slope,
   /// so a Newton iterate that strays off the profile still sees a smooth, finite curve.
   template <class Scalar>
   [[nodiscard]] WHEELRAIL_ALWAYS_INLINE CurveSample<Scalar> evaluate(const Scalar& u) const noexcept {

@@ -88,30 +88,15 @@ class RailDatabase {
     const std::size_t k =
         static_cast<std::size_t>(std::min(static_cast<std::int64_t>(x), static_cast<std::int64_t>(last) - 1));
     const Scalar w = (s - (s0_ + static_cast<double>(k) * step_)) * inverse_step_;
-    // The 24 tabulated values of a node are contiguous (static_asserts below): one loop the
-    // compiler vectorises for double.
+    // The 24 tabulated values of a node are contiguous (static_asserts below); each block goes
+    // straight into the output (for double, four loops the compiler vectorises; no temporaries).
     const double* a = values(nodes_[k]);
     const double* b = values(nodes_[k + 1]);
-    if constexpr (std::is_arithmetic_v<Scalar>) {  // straight into the output: four vectorised loops
-      Scalar* position = out.position.data();
-      Scalar* frame = out.frame.data();
-      Scalar* d_position = out.d_position.data();
-      Scalar* d_frame = out.d_frame.data();
-      for (int i = 0; i < 3; ++i) position[i] = w * (b[i] - a[i]) + a[i];
-      for (int i = 0; i < 9; ++i) frame[i] = w * (b[3 + i] - a[3 + i]) + a[3 + i];
-      for (int i = 0; i < 3; ++i) d_position[i] = w * (b[12 + i] - a[12 + i]) + a[12 + i];
-      for (int i = 0; i < 9; ++i) d_frame[i] = w * (b[15 + i] - a[15 + i]) + a[15 + i];
-    } else {  // Jets: straight into the output, no temporaries
-      const auto lerp = [&](int i) { return Scalar(w * (b[i] - a[i]) + a[i]); };
-      for (int i = 0; i < 3; ++i) {
-        out.position[i] = lerp(i);
-        out.d_position[i] = lerp(12 + i);
-      }
-      for (int i = 0; i < 9; ++i) {
-        out.frame.data()[i] = lerp(3 + i);
-        out.d_frame.data()[i] = lerp(15 + i);
-      }
-    }
+    const auto lerp = [&](int i) { return Scalar(w * (b[i] - a[i]) + a[i]); };
+    for (int i = 0; i < 3; ++i) out.position[i] = lerp(i);
+    for (int i = 0; i < 9; ++i) out.frame.data()[i] = lerp(3 + i);
+    for (int i = 0; i < 3; ++i) out.d_position[i] = lerp(12 + i);
+    for (int i = 0; i < 9; ++i) out.d_frame.data()[i] = lerp(15 + i);
     return RailLookup::ok;
   }
 
